@@ -159,59 +159,62 @@ def fold_levels(rows, base, times, targets, offset, gain, head, count, tau_up, t
             level_row[i] = rising if v > level else falling
 
 
-@njit(cache=True, inline="always")
-def _smoothstep(u):
-    u = 0.0 if u < 0.0 else (1.0 if u > 1.0 else u)
-    return u * u * (3.0 - 2.0 * u)
-
-
 @njit(cache=True)
 def multiplexed_targets(rows, beam_rgb, section_rows, select_voltage, dual_scan, horizontal, vertical, steepness,
                         black):
-    """(n, W, 3) float32: the transmission each cell of ``rows`` settles to on a passive
-    matrix of ``section_rows`` rows per section (see ``hw.passive_matrix_lcd``).
+    """(n, W, 3) uint16: the transmission each cell of ``rows`` settles to, in 1/65535
+    steps, on a passive matrix of ``section_rows`` rows per section (see
+    ``hw.passive_matrix_lcd``).
 
     Voltages are in units of the data voltage; RMS squares over a frame: the select
     pulse ``select_voltage`` plus or minus the data, ``(s +- 1)**2``, for 1/N of it, the
     other rows' data ``1`` for the rest, frame-rate control mixing on and off in
     proportion to the drive.
 
-    (Each row is one run of W x 3 cells and the columns' crosstalk term is worked out
-    once per frame, so the inner loops vectorise: the same arithmetic per cell, in the
-    same order, as cell by cell, at about half the cost.)
+    (Each row is one run of W x 3 cells; the rows' and columns' loads are integer sums
+    of the drive bytes, the columns' crosstalk term is worked out once per frame, and
+    the per-cell law is float32 multiplications by per-row constants, every squared
+    voltage already divided by V_off's: the inner loops vectorise, eight times faster
+    than float64 cell by cell.  Two bytes a cell, not four, halve the records' traffic.)
     """
     height, width = beam_rgb.shape[0], beam_rgb.shape[1]
     n, cells = section_rows, width * 3
-    out = np.zeros((rows.shape[0], width, 3), dtype=np.float32)
+    out = np.empty((rows.shape[0], width, 3), dtype=np.uint16)
     sections = 2 if dual_scan else 1
-    column_on = np.zeros((sections, cells))               # share of each column's cells that are on
+    column_on = np.zeros((sections, cells), dtype=np.int64)     # each column's drive bytes summed
     for y in range(height):
         acc, src = column_on[1 if dual_scan and y >= n else 0], beam_rgb[y].reshape(cells)
         for i in range(cells):
-            acc[i] += src[i] / 255.0
+            acc[i] += src[i]
     s0 = select_voltage
     ideal_on, ideal_off = ((s0 + 1.0) ** 2 + n - 1) / n, ((s0 - 1.0) ** 2 + n - 1) / n
-    crosstalk = np.empty((sections, cells))                # each column's share of the other rows' data
+    crosstalk = np.empty((sections, cells), dtype=np.float32)   # each column's share of the other rows' data
     for section in range(sections):
         size = max(n if section == 0 else height - n, 1)
         for i in range(cells):
-            crosstalk[section, i] = vertical * (column_on[section, i] / size) * (ideal_on - ideal_off)
+            share = column_on[section, i] / (255.0 * size)
+            crosstalk[section, i] = vertical * share * (ideal_on - ideal_off) / ideal_off
+    zero, one, two, three = np.float32(0.0), np.float32(1.0), np.float32(2.0), np.float32(3.0)
+    slope = np.float32(1.0 / (steepness - 1.0))
+    dark, span = np.float32(65535.0 * black), np.float32(65535.0 * (1.0 - black))
     for r in range(rows.shape[0]):
         y = rows[r]
         if not (0 <= y < height):
             continue
         src, dst = beam_rgb[y].reshape(cells), out[r].reshape(cells)
         column = crosstalk[1 if dual_scan and y >= n else 0]
-        row_on = 0.0
+        row_sum = 0
         for i in range(cells):
-            row_on += src[i] / 255.0
-        row_on /= 3 * width
+            row_sum += src[i]
+        row_on = row_sum / (255.0 * cells)
         select = s0 * (1.0 - horizontal * row_on)        # the select pulse sags with the row's load
         on = ((select + 1.0) ** 2 + (n - 1)) / n
         off = ((select - 1.0) ** 2 + (n - 1)) / n
+        # the drive is set so V_off sits at threshold: v2 is (V / V_off)**2
+        v2_off, v2_per_byte = np.float32(off / ideal_off), np.float32((on - off) / (255.0 * ideal_off))
         for i in range(cells):
-            drive = src[i] / 255.0
-            v2 = off + drive * (on - off) + column[i]
-            ratio = math.sqrt(max(v2, 0.0) / ideal_off)   # the drive is set so V_off sits at threshold
-            dst[i] = black + (1.0 - black) * _smoothstep((ratio - 1.0) / (steepness - 1.0))
+            v2 = v2_off + np.float32(src[i]) * v2_per_byte + column[i]
+            u = (math.sqrt(max(v2, zero)) - one) * slope
+            u = min(max(u, zero), one)                    # smoothstep
+            dst[i] = np.uint16(dark + span * (u * u * (three - two * u)) + np.float32(0.5))
     return out

@@ -106,7 +106,7 @@ class PassiveMatrixLCD(HoldPanel):
     """
 
     technology = "passive-matrix LCD"
-    content_dtype = np.float32        # the levels cells settle to: they depend on the whole frame
+    content_dtype = np.uint16         # the levels cells settle to (they depend on the whole frame), /65535
 
     def __init__(self, machine, *, liquid_crystal: str = "STN", dual_scan: bool = True,
                  response_time: float | None = None, horizontal_crosstalk: float = 0.03,
@@ -138,7 +138,7 @@ class PassiveMatrixLCD(HoldPanel):
         return float(_smoothstep((self.selection_ratio - 1.0) / (self.steepness - 1.0)))
 
     def _mapping(self):
-        return 0.0, 1.0
+        return 0.0, 1.0 / 65535.0
 
     def _source(self, rows, beam_rgb):
         return self._targets(rows, beam_rgb), np.arange(rows.size)

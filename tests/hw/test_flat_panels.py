@@ -221,7 +221,8 @@ def test_passive_crosstalk_streaks_the_rows_and_columns_of_bright_objects():
     frame = m.timing.frame_period
     clean, streaked = ideal.image(frame)[..., 1], real.image(frame)[..., 1]
     on, off = picture == 15, picture == 0
-    assert np.allclose(clean[off], ideal.black, atol=1e-6) and np.allclose(clean[on], 1.0, atol=1e-6)
+    step = 0.5 / 65535                           # targets are kept in 1/65535 steps
+    assert np.allclose(clean[off], ideal.black, atol=step) and np.allclose(clean[on], 1.0, atol=step)
     assert streaked[100, 20] < streaked[350, 11] - 0.02       # horizontal: the busy row's cells dimmer
     assert streaked[260, 11] > streaked[260, 25] + 0.01       # vertical: a glow above the bar, in its column
     assert streaked[50, 11] == pytest.approx(streaked[50, 25])  # the other section's columns are their own

@@ -294,11 +294,7 @@ def _light(beam_rgb, t_new, t_old, split, pixel_period, refresh_period, t, guns,
     for y in range(height):
         acc[:, :] = 0.0
         row = beam_rgb[y]
-        cut = split[y]
-        if cut < 0:
-            cut = 0
-        elif cut > width:   # the split is trusted only within the row
-            cut = width
+        cut = min(max(split[y], 0), width)      # the split is trusted only within the row
         new_start, old_start = t_new[y], t_old[y]
         has_new, has_old = new_start != -np.inf, old_start != -np.inf
         k0 = 1

@@ -156,9 +156,8 @@ def test_kernels_import_no_device_module_back():
 # no new one may join them.  (The display processor's microcode loop keeps its registers
 # in locals for speed; its steps are inlined helpers.)
 MAX_FILE_LINES, MAX_FUNCTION_LINES = 600, 80
-LONG_FILES = {"hw/video.py": 631}
-LONG_FUNCTIONS = {("hw/display_processor_kernel.py", "run"): 141, ("hw/vector_crt_kernel.py", "deposit_segments"): 89,
-                  ("hw/crt.py", "_light"): 81}
+LONG_FILES: dict[str, int] = {}
+LONG_FUNCTIONS = {("hw/display_processor_kernel.py", "run"): 141, ("hw/vector_crt_kernel.py", "deposit_segments"): 89}
 
 
 def _source_files():

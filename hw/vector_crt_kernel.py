@@ -85,6 +85,19 @@ def segments_ok(x0, y0, x1, y1, t0, t1, intensity, linetype, offset, energy, eye
     return segments_valid(x0, y0, x1, y1, t0, t1, intensity, linetype, offset, pattern_counts.size)
 
 
+@njit(cache=True, inline="always")
+def _near_tube(bx0, by0, bx1, by1, t0, t1, offset):
+    """The part of a far-off segment near the tube (its times and pattern offset follow),
+    so a deposit's sample arithmetic stays in exact integer range: (any left, x0, y0, x1,
+    y1, t0, t1, offset, length)."""
+    u_lo, u_hi = _clip_parameter(bx0, bx1 - bx0, -4096.0, 5120.0, 0.0, 1.0)
+    u_lo, u_hi = _clip_parameter(by0, by1 - by0, -4096.0, 5120.0, u_lo, u_hi)
+    length = math.hypot(bx1 - bx0, by1 - by0)
+    return (u_lo <= u_hi, bx0 + u_lo * (bx1 - bx0), by0 + u_lo * (by1 - by0), bx0 + u_hi * (bx1 - bx0),
+            by0 + u_hi * (by1 - by0), t0 + u_lo * (t1 - t0), t0 + u_hi * (t1 - t0), offset + u_lo * length,
+            (u_hi - u_lo) * length)
+
+
 @njit(cache=True, nogil=True)
 def deposit_segments(x0, y0, x1, y1, t0, t1, intensity, linetype, offset, t_now, energy, eye,
                      taus, weights, eye_time, ref_speed, pattern_lengths, pattern_counts, active):
@@ -110,31 +123,17 @@ def deposit_segments(x0, y0, x1, y1, t0, t1, intensity, linetype, offset, t_now,
         level = intensity[j]
         if level == 0:
             continue
-        # far-off geometry: keep the part near the tube (times and pattern offset follow),
-        # so the sample arithmetic below stays in exact integer range
-        bx0, by0, bx1, by1 = float(x0[j]), float(y0[j]), float(x1[j]), float(y1[j])
-        u_lo, u_hi = _clip_parameter(bx0, bx1 - bx0, -4096.0, 5120.0, 0.0, 1.0)
-        u_lo, u_hi = _clip_parameter(by0, by1 - by0, -4096.0, 5120.0, u_lo, u_hi)
-        if u_lo > u_hi:
+        near, bx0, by0, bx1, by1, seg_t0, seg_t1, seg_offset, length = _near_tube(
+            float(x0[j]), float(y0[j]), float(x1[j]), float(y1[j]), t0[j], t1[j], offset[j])
+        if not near:
             continue
-        length = math.hypot(bx1 - bx0, by1 - by0)
-        seg_t0 = t0[j] + u_lo * (t1[j] - t0[j])
-        seg_t1 = t0[j] + u_hi * (t1[j] - t0[j])
-        seg_offset = offset[j] + u_lo * length
-        bx0, by0, bx1, by1 = (bx0 + u_lo * (bx1 - bx0), by0 + u_lo * (by1 - by0),
-                              bx0 + u_hi * (bx1 - bx0), by0 + u_hi * (by1 - by0))
-        length = (u_hi - u_lo) * length
         # beam units -> output pixels (row 0 at the top of the tube), endpoints on pixel
         # centres, then one sample per pixel along the major axis (a DDA), so a line is
         # evenly bright at any output resolution
         cx0, cy0 = _beam_to_pixel(bx0, by0, width, height)
         cx1, cy1 = _beam_to_pixel(bx1, by1, width, height)
-        px0 = math.floor(cx0)
-        py0 = math.floor(cy0)
-        px1 = math.floor(cx1)
-        py1 = math.floor(cy1)
-        dx = px1 - px0
-        dy = py1 - py0
+        px0, py0, px1, py1 = math.floor(cx0), math.floor(cy0), math.floor(cx1), math.floor(cy1)
+        dx, dy = px1 - px0, py1 - py0
         steps = int(max(abs(dx), abs(dy)))
         n = steps + 1
         s_lo, s_hi = _clip_parameter(px0, dx, -0.5, width - 0.5, 0.0, 1.0)

@@ -157,7 +157,7 @@ def test_kernels_import_no_device_module_back():
 # in locals for speed; its steps are inlined helpers.)
 MAX_FILE_LINES, MAX_FUNCTION_LINES = 600, 80
 LONG_FILES: dict[str, int] = {}
-LONG_FUNCTIONS = {("hw/display_processor_kernel.py", "run"): 141, ("hw/vector_crt_kernel.py", "deposit_segments"): 89}
+LONG_FUNCTIONS = {("hw/display_processor_kernel.py", "run"): 141}
 
 
 def _source_files():

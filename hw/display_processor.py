@@ -355,7 +355,7 @@ class DisplayProcessor:
             n, full = kernel.run(
                 words, op, size, operands, self._font_offsets, self._font_entries, self._char_sizes,
                 self._ints, self._floats, self._stack, self._params, target, frame_limit, fetch_limit,
-                b.x0, b.y0, b.x1, b.y1, b.t0, b.t1, b.intensity, b.linetype, b.address, b.name, b.offset, b.color)
+                (b.x0, b.y0, b.x1, b.y1, b.t0, b.t1, b.intensity, b.linetype, b.address, b.name, b.offset, b.color))
             if n < 0:
                 raise RuntimeError("the display processor's registers or tables are inconsistent "
                                    "(the compiled loop refused them at its entry); this is a bug")

@@ -33,12 +33,22 @@ of a COLOR instruction, P[COLOR_WAIT + 4 * old + new] seconds from colour ``old`
 ``new`` (the high voltage of a penetration tube slewing and settling; all 0 for a
 monochrome tube).
 
+The loop (``run``) makes every instruction one *beam operation*: stand still until
+T_M0 (fetch and settling), sweep from (FX0, FY0) to (FX1, FY1) until T_M1 (beam on for
+a draw), dwell until T_END (beam on for a point).  An operation still in flight when a
+run stops is emitted up to that instant and finished by the next call, so a run may
+stop at any instant.  Registers live in locals there (the compiler keeps them in
+machine registers) and go back to the arrays on exit; the steps are inlined helpers,
+except the emission of the operation in flight, which as one made the loop three times
+slower (measured: the helper's segment-buffer arguments).
+
 Imported on first use of a display processor (numba comes with it), so ``import hw``
 stays fast.
 """
 
 import math
 
+import numpy as np
 from numba import njit
 
 from hw.displayfile import BY_MNEMONIC, COLORS
@@ -70,6 +80,9 @@ MOVE, LINE, MOVER, LINER, POINT, TEXT = (BY_MNEMONIC[m].code for m in ("MOVE", "
 SET_INTENSITY, SET_LINETYPE, SET_BLINK, SET_NAME, SET_COLOR = (BY_MNEMONIC[m].code for m in
                                                           ("INTENSITY", "LINETYPE", "BLINK", "NAME", "COLOR"))
 JUMP, CALL, RET, HALT, SYNC = (BY_MNEMONIC[m].code for m in ("JUMP", "CALL", "RET", "HALT", "SYNC"))
+MOTIONS = (MOVE, LINE, POINT, MOVER, LINER)
+ATTRIBUTES = (SET_INTENSITY, SET_LINETYPE, SET_BLINK, SET_NAME, SET_COLOR)
+CONTROLS = (JUMP, CALL, RET)
 
 
 @njit(cache=True)
@@ -90,15 +103,21 @@ def _next_tick(t, sync_hz):
 
 
 @njit(cache=True)
-def layout_ok(words, op, size, operands, font_off, font_ent, char_sizes, R, F, stack, P):
+def layout_ok(words, op, size, operands, font_off, font_ent, char_sizes, R, F, stack, P, seg):
     """Entry check of ``run``: every array has the shape the loop indexes, the registers
-    that index arrays are in range, the font tables stay inside themselves.  numba does
-    not check bounds, so the loop may index only what this has checked (and what it
-    checks itself as it goes: pc, jump targets, text words, character codes)."""
+    that index arrays are in range, the font tables stay inside themselves, the twelve
+    segment buffers are as long as each other.  numba does not check bounds, so the loop
+    may index only what this has checked (and what it checks itself as it goes: pc,
+    jump targets, text words, character codes)."""
+    cap = seg[0].size
+    for size_ in (seg[1].size, seg[2].size, seg[3].size, seg[4].size, seg[5].size, seg[6].size, seg[7].size,
+                  seg[8].size, seg[9].size, seg[10].size, seg[11].size):
+        if size_ != cap:
+            return False
     nmem = op.size
     if words.size != nmem or size.size != nmem or operands.shape[0] < 3 or operands.shape[1] != nmem:
         return False
-    if R.size < N_INT or F.size < N_FLOAT or P.size < N_PARAMETERS:
+    if R.size != N_INT or F.size != N_FLOAT or P.size < N_PARAMETERS:     # the loop unpacks R and F
         return False
     if font_off.size != FONT_CODES + 1 or font_ent.shape[1] < 3 or char_sizes.size < 8:
         return False
@@ -115,38 +134,35 @@ def layout_ok(words, op, size, operands, font_off, font_ent, char_sizes, R, F, s
 
 
 @njit(cache=True)
-def _emit(n, a, b, t_m0, t_m1, fx0, fy0, fx1, fy1, intensity, linetype, iaddr, name, color,
-          ox0, oy0, ox1, oy1, ot0, ot1, oint, olt, oaddr, oname, ooff, ocol):
+def _emit(n, a, b, t_m0, t_m1, fx0, fy0, fx1, fy1, intensity, linetype, iaddr, name, color, seg):
     """Write the part [a, b] of the sweep (fx0, fy0) -> (fx1, fy1) over [t_m0, t_m1] as
-    segment n (a dwell when t_m0 == t_m1 and the ends coincide); returns n + 1."""
+    segment n of ``seg`` (x0, y0, x1, y1, t0, t1, intensity, linetype, address, name,
+    offset, color: ``hw.beam.BeamSegments``' fields); a dwell when t_m0 == t_m1 and the
+    ends coincide.  Returns n + 1."""
     dx = fx1 - fx0
     dy = fy1 - fy0
     s0 = (a - t_m0) / (t_m1 - t_m0) if t_m1 > t_m0 else 1.0
     s1 = (b - t_m0) / (t_m1 - t_m0) if t_m1 > t_m0 else 1.0
-    ox0[n] = fx0 + s0 * dx
-    oy0[n] = fy0 + s0 * dy
-    ox1[n] = fx0 + s1 * dx
-    oy1[n] = fy0 + s1 * dy
-    ot0[n] = a
-    ot1[n] = b
-    oint[n] = intensity
-    olt[n] = linetype
-    oaddr[n] = iaddr
-    oname[n] = name
-    ocol[n] = color
-    ooff[n] = s0 * math.hypot(dx, dy) if t_m1 > t_m0 else 0.0   # where the line pattern resumes
+    seg[0][n], seg[1][n] = fx0 + s0 * dx, fy0 + s0 * dy
+    seg[2][n], seg[3][n] = fx0 + s1 * dx, fy0 + s1 * dy
+    seg[4][n], seg[5][n] = a, b
+    seg[6][n], seg[7][n], seg[8][n], seg[9][n] = intensity, linetype, iaddr, name
+    seg[10][n] = s0 * math.hypot(dx, dy) if t_m1 > t_m0 else 0.0   # where the line pattern resumes
+    seg[11][n] = color
     return n + 1
 
 
 @njit(cache=True, inline="always")
-def _text_stroke(words, nmem, font_off, font_ent, iaddr, text_i, text_step, cursor_x, cursor_y, scale):
+def _text_stroke(words, nmem, font_off, font_ent, iaddr, text_i, text_n, text_step, cursor_x, cursor_y, scale):
     """The character generator's next stroke of a TEXT at ``iaddr``: it reads its
     characters from memory as it goes, so a word patched (or cut off) under a TEXT in
     progress is checked here, at the stroke that reads it.
 
     Returns (kind, detail, text_i, text_step, cursor_x, cursor_y, x, y, pen_down): kind 0
     a stroke to (x, y), 1 a code without a glyph (skipped), 2 a fault (detail: the code,
-    or -1 for a word past the end of memory)."""
+    or -1 for a word past the end of memory), 3 the text is done."""
+    if text_i >= text_n:
+        return 3, 0, text_i, text_step, cursor_x, cursor_y, cursor_x, cursor_y, False
     address = iaddr + 1 + text_i // 2
     if address >= nmem:
         return 2, -1, text_i, text_step, cursor_x, cursor_y, cursor_x, cursor_y, False
@@ -174,28 +190,30 @@ def _text_stroke(words, nmem, font_off, font_ent, iaddr, text_i, text_step, curs
 
 
 @njit(cache=True, inline="always")
-def _control(code, target, pc, sp, stack, nmem):
-    """JUMP, CALL and RET: returns (fault, detail, pc, sp), fault 0 when the flow moved."""
+def _control(code, target, pc, sp, stack, nmem, detail):
+    """JUMP, CALL and RET: returns (fault, detail, pc, sp), fault OK when the flow moved;
+    ``detail`` becomes the target of a jump outside memory."""
     if code == RET:
         if sp <= 0:
-            return E_UNDERFLOW, 0, pc, sp
-        return OK, 0, stack[sp - 1], sp - 1
+            return E_UNDERFLOW, detail, pc, sp
+        return OK, detail, stack[sp - 1], sp - 1
     if target < 0 or target >= nmem:
         return E_JUMP, target, pc, sp
     if code == CALL:
         if sp >= stack.size:
-            return E_OVERFLOW, 0, pc, sp
+            return E_OVERFLOW, detail, pc, sp
         stack[sp] = pc
         sp += 1
-    return OK, 0, target, sp
+    return OK, detail, target, sp
 
 
 @njit(cache=True, inline="always")
-def _motion(code, a_op, b_op, dwell, x, y, t1, settle, speed, dwell_unit, on):
+def _motion(code, a_op, b_op, dwell, x, y, t1, settle, speed, dwell_unit, intensity, blink, blink_hz):
     """MOVE, LINE, MOVER, LINER, POINT from the beam at (x, y), fetched by ``t1``: the target,
     the sweep's start and end (settling, then the length at the deflection speed), the
-    end of the dwell, and whether the sweep and the dwell are lit (``on``: the beam is
-    unblanked).  Returns (fx1, fy1, t_m0, t_m1, t_end, vis_m, vis_d)."""
+    end of the dwell, and whether the sweep and the dwell are lit (the beam is unblanked
+    once it has settled).  Returns (fx1, fy1, t_m0, t_m1, t_end, vis_m, vis_d)."""
+    on = _beam_on(intensity, blink, t1 + settle, blink_hz)
     if code == MOVER or code == LINER:
         fx1, fy1 = x + a_op, y + b_op
     else:
@@ -231,145 +249,97 @@ def _attribute(code, a_op, intensity, linetype, blink, name, color, t1, P):
     return intensity, linetype, blink, name, color, t_end
 
 
-@njit(cache=True)
-def run(words, op, size, operands, font_off, font_ent, char_sizes, R, F, stack, P, target,
-        frame_limit, fetch_limit, ox0, oy0, ox1, oy1, ot0, ot1, oint, olt, oaddr, oname, ooff, ocol):
-    """The processor's microcode loop: run until simulated time ``target``, until the
-    segment buffers are full, until ``frame_limit`` frames have ended or until
-    ``fetch_limit`` instructions have been fetched and finished (limits < 0: none).
-    Returns (segments written, buffers full?); (-1, False) if ``layout_ok`` refuses the
-    arrays (nothing is touched then).
+@njit(cache=True, inline="always")
+def _fetch_fault(t, frame_start, watchdog, pc, nmem, op, operands, words, char_sizes, detail):
+    """What stops a fetch at ``pc`` before it executes: (fault, detail), OK when none."""
+    if t - frame_start > watchdog:
+        return E_WATCHDOG, detail
+    if pc < 0 or pc >= nmem:
+        return E_END, detail
+    if op[pc] < 0:                          # a word that does not decode: its fault code
+        return -op[pc], words[pc]
+    if op[pc] == TEXT and not 0 <= operands[0, pc] < char_sizes.size:
+        return E_BADWORD, words[pc]         # a character size the generator does not have
+    return OK, detail
 
-    Every instruction becomes one *beam operation*: stand still until t_m0 (fetch and
-    settling), sweep from (fx0, fy0) to (fx1, fy1) until t_m1 (beam on for a draw),
-    dwell until t_end (beam on for a point).  An operation still in flight at
-    ``target`` is emitted up to ``target`` and finished by the next call, so a run
-    may stop at any instant.  Registers live in locals here (the compiler keeps them
-    in machine registers) and go back to R and F on exit; the steps are inlined.
-    """
-    cap = ox0.size
-    if (oy0.size != cap or ox1.size != cap or oy1.size != cap or ot0.size != cap or ot1.size != cap
-            or oint.size != cap or olt.size != cap or oaddr.size != cap or oname.size != cap or ooff.size != cap
-            or ocol.size != cap):
+
+@njit(cache=True)
+def run(words, op, size, operands, font_off, font_ent, char_sizes, R, F, stack, P, target, frame_limit,
+        fetch_limit, seg):
+    """The microcode loop (module docstring): run until time ``target``, the buffers ``seg`` (``_emit``) are
+    full, ``frame_limit`` frames have ended or ``fetch_limit`` instructions have been fetched and finished
+    (limits < 0: none).  Returns (segments written, full?); (-1, False), touching nothing, if refused."""
+    if not layout_ok(words, op, size, operands, font_off, font_ent, char_sizes, R, F, stack, P, seg):
         return -1, False
-    if not layout_ok(words, op, size, operands, font_off, font_ent, char_sizes, R, F, stack, P):
-        return -1, False
-    fetch, settle, speed, dwell_unit, stroke_t = P[FETCH_TIME], P[SETTLE_TIME], P[SPEED], P[DWELL_UNIT], P[STROKE_TIME]
-    sync_hz, blink_hz, watchdog = P[SYNC_HZ], P[BLINK_HZ], P[WATCHDOG]
-    nmem = op.size
-    pc, intensity, linetype, blink, name, sp = R[PC], R[INTENSITY], R[LINETYPE], R[BLINK], R[NAME], R[SP]
-    frames, err, err_addr, mode, iaddr = R[FRAMES], R[ERROR], R[ERROR_ADDR], R[MODE], R[IADDR]
-    text_i, text_n, text_step, busy, vis_m, vis_d = R[TEXT_I], R[TEXT_N], R[TEXT_STEP], R[BUSY], R[VIS_MOTION], R[VIS_DWELL]
-    detail, fetches, color = R[DETAIL], R[FETCHES], R[COLOR]
-    t, x, y, t_m0, t_m1, t_end = F[TIME], F[X], F[Y], F[T_M0], F[T_M1], F[T_END]
-    fx0, fy0, fx1, fy1, emitted = F[FX0], F[FY0], F[FX1], F[FY1], F[EMITTED]
-    frame_start, prev_frame_start, pass_time = F[FRAME_START], F[PREV_FRAME_START], F[PASS_TIME]
-    cursor_x, cursor_y, scale = F[CURSOR_X], F[CURSOR_Y], F[SCALE]
-    n = 0
-    full = False
+    fetch, settle, speed, dwell_unit, stroke_t, sync_hz, blink_hz, watchdog = P[:COLOR_WAIT]   # PARAMETERS, in order
+    nmem, cap = op.size, seg[0].size
+    (pc, intensity, linetype, blink, name, sp, frames, err, err_addr, mode, iaddr, text_i, text_n, text_step,
+     busy, vis_m, vis_d, detail, fetches, color) = R                      # INT_REGISTERS, in order
+    (t, x, y, t_m0, t_m1, t_end, fx0, fy0, fx1, fy1, emitted, frame_start, prev_frame_start, pass_time,
+     cursor_x, cursor_y, scale) = F                                       # FLOAT_REGISTERS, in order
+    n, full = 0, False
     while True:
-        if busy == 1:
-            # ---- the operation in flight: emit its visible part up to t_stop
-            if n + 2 > cap:
-                full = True
+        if busy == 1:                  # ---- the operation in flight: emit its visible part up to t_stop
+            full = n + 2 > cap
+            if full:
                 break
             t_stop = min(t_end, target)
             if vis_m == 1 and t_m1 > t_m0:
-                a = max(emitted, t_m0)
-                b = min(t_stop, t_m1)
+                a, b = max(emitted, t_m0), min(t_stop, t_m1)
                 if b > a:
-                    n = _emit(n, a, b, t_m0, t_m1, fx0, fy0, fx1, fy1, intensity, linetype, iaddr, name, color,
-                              ox0, oy0, ox1, oy1, ot0, ot1, oint, olt, oaddr, oname, ooff, ocol)
+                    n = _emit(n, a, b, t_m0, t_m1, fx0, fy0, fx1, fy1, intensity, linetype, iaddr, name, color, seg)
             if vis_d == 1:
-                a = max(emitted, t_m1)
-                b = min(t_stop, t_end)
+                a, b = max(emitted, t_m1), min(t_stop, t_end)
                 if b > a:                       # the dwell: the beam stands at the target
-                    n = _emit(n, a, b, t_m1, t_m1, fx1, fy1, fx1, fy1, intensity, linetype, iaddr, name, color,
-                              ox0, oy0, ox1, oy1, ot0, ot1, oint, olt, oaddr, oname, ooff, ocol)
+                    n = _emit(n, a, b, t_m1, t_m1, fx1, fy1, fx1, fy1, intensity, linetype, iaddr, name, color, seg)
             emitted = t_stop
             if t_end > target:
                 t = target
                 break
-            # ---- the operation is over: the beam is at its target; a frame wait ends
+            # ---- over: the beam is at its target; a frame wait ends (HALT: restart from the top)
             t, x, y, busy = t_end, fx1, fy1, 0
             if mode == M_RESTART or mode == M_RESUME:
-                if mode == M_RESTART:          # HALT: the refresh cycle starts over from the top
-                    pc, sp = 0, 0
+                pc, sp = (0, 0) if mode == M_RESTART else (pc, sp)
                 prev_frame_start, frame_start, mode = frame_start, t, M_FETCH
             continue
-        if err != 0 or t >= target:
-            break
-        fx0, fy0, fx1, fy1, emitted, vis_m, vis_d = x, y, x, y, t, 0, 0
-        busy = 1
-        if mode == M_TEXT:
-            # ---- the character generator: one stroke (pen up or down) per step
-            if text_i >= text_n:
-                mode, busy = M_FETCH, 0
-                continue
+        if err != 0 or t >= target or (mode != M_TEXT and 0 <= fetch_limit <= fetches):
+            break                          # (a fetch limit lets the character generator finish a TEXT)
+        fx0, fy0, fx1, fy1, emitted, vis_m, vis_d, busy = x, y, x, y, t, 0, 0, 1
+        if mode == M_TEXT:             # the character generator: one stroke (pen up or down) per step
             kind, bad_code, text_i, text_step, cursor_x, cursor_y, fx1, fy1, pen_down = _text_stroke(
-                words, nmem, font_off, font_ent, iaddr, text_i, text_step, cursor_x, cursor_y, scale)
-            if kind == 2:
-                err, err_addr, detail, busy = E_TEXT, iaddr, bad_code, 0
-            elif kind == 1:
-                busy = 0
-            else:
+                words, nmem, font_off, font_ent, iaddr, text_i, text_n, text_step, cursor_x, cursor_y, scale)
+            if kind == 0:
                 t_m0, t_m1, t_end = t, t + stroke_t, t + stroke_t
                 vis_m = 1 if pen_down and _beam_on(intensity, blink, t, blink_hz) else 0
+            err, err_addr, detail = (E_TEXT, iaddr, bad_code) if kind == 2 else (err, err_addr, detail)
+            mode, busy = M_FETCH if kind == 3 else mode, 1 if kind == 0 else 0
             continue
         # ---- fetch and start the instruction at pc
-        if 0 <= fetch_limit <= fetches:
-            busy = 0
-            break
-        if t - frame_start > watchdog:
-            err, err_addr, busy = E_WATCHDOG, pc, 0
+        fault, detail = _fetch_fault(t, frame_start, watchdog, pc, nmem, op, operands, words, char_sizes, detail)
+        if fault != OK:
+            err, err_addr, busy = fault, pc, 0
             continue
-        if pc < 0 or pc >= nmem:
-            err, err_addr, busy = E_END, pc, 0
-            continue
-        code = op[pc]
-        if code < 0:
-            err, err_addr, detail, busy = -code, pc, words[pc], 0
-            continue
-        iaddr = pc
-        fetches += 1
-        pc += size[pc]
-        t1 = t + size[iaddr] * fetch
-        a_op, b_op = operands[0, iaddr], operands[1, iaddr]
+        code, iaddr, fetches, a_op, b_op = op[pc], pc, fetches + 1, operands[0, pc], operands[1, pc]
+        pc, t1 = pc + size[pc], t + size[pc] * fetch
         t_m0, t_m1, t_end = t1, t1, t1
-        if code == MOVE or code == LINE or code == POINT or code == MOVER or code == LINER:
-            on = _beam_on(intensity, blink, t1 + settle, blink_hz)
+        if code in MOTIONS:
             fx1, fy1, t_m0, t_m1, t_end, vis_m, vis_d = _motion(code, a_op, b_op, operands[2, iaddr], x, y, t1,
-                                                                 settle, speed, dwell_unit, on)
-        elif code == TEXT:
-            if not 0 <= a_op < char_sizes.size:
-                err, err_addr, detail, busy = E_BADWORD, iaddr, words[iaddr], 0
-                continue
-            scale, cursor_x, cursor_y = char_sizes[a_op], x, y
-            text_i, text_n, text_step, mode = 0, b_op, 0, M_TEXT
-        elif code == SET_INTENSITY or code == SET_LINETYPE or code == SET_BLINK or code == SET_NAME \
-                or code == SET_COLOR:
+                                                                 settle, speed, dwell_unit, intensity, blink, blink_hz)
+        elif code == TEXT:                 # (its size field was checked by _fetch_fault)
+            scale, cursor_x, cursor_y, text_i, text_n, text_step, mode = char_sizes[a_op], x, y, 0, b_op, 0, M_TEXT
+        elif code in ATTRIBUTES:
             intensity, linetype, blink, name, color, t_end = _attribute(code, a_op, intensity, linetype, blink,
                                                                         name, color, t1, P)
-        elif code == JUMP or code == CALL or code == RET:
-            fault, jump_detail, pc, sp = _control(code, a_op, pc, sp, stack, nmem)
-            if fault != OK:
-                err, err_addr, busy = fault, iaddr, 0
-                if fault == E_JUMP:
-                    detail = jump_detail
+        elif code in CONTROLS:
+            err, detail, pc, sp = _control(code, a_op, pc, sp, stack, nmem, detail)
+            err_addr, busy = (iaddr, 0) if err != OK else (err_addr, busy)
         elif code == HALT or code == SYNC:
-            frames += 1
-            pass_time = t1 - frame_start
-            t_end = _next_tick(t1, sync_hz)
-            t_m0, t_m1 = t_end, t_end
-            mode = M_RESTART if code == HALT else M_RESUME
+            frames, pass_time, mode = frames + 1, t1 - frame_start, M_RESTART if code == HALT else M_RESUME
+            t_end = t_m0 = t_m1 = _next_tick(t1, sync_hz)
             if 0 <= frame_limit <= frames:
                 break
-    R[PC], R[INTENSITY], R[LINETYPE], R[BLINK], R[NAME], R[SP] = pc, intensity, linetype, blink, name, sp
-    R[FRAMES], R[ERROR], R[ERROR_ADDR], R[MODE], R[IADDR] = frames, err, err_addr, mode, iaddr
-    R[TEXT_I], R[TEXT_N], R[TEXT_STEP], R[BUSY], R[VIS_MOTION], R[VIS_DWELL] = text_i, text_n, text_step, busy, vis_m, vis_d
-    R[DETAIL], R[FETCHES], R[COLOR] = detail, fetches, color
-    F[TIME], F[X], F[Y], F[T_M0], F[T_M1], F[T_END] = t, x, y, t_m0, t_m1, t_end
-    F[FX0], F[FY0], F[FX1], F[FY1], F[EMITTED] = fx0, fy0, fx1, fy1, emitted
-    F[FRAME_START], F[PREV_FRAME_START], F[PASS_TIME] = frame_start, prev_frame_start, pass_time
-    F[CURSOR_X], F[CURSOR_Y], F[SCALE] = cursor_x, cursor_y, scale
+    R[:] = np.array((pc, intensity, linetype, blink, name, sp, frames, err, err_addr, mode, iaddr, text_i, text_n,
+                     text_step, busy, vis_m, vis_d, detail, fetches, color), dtype=np.int64)
+    F[:] = np.array((t, x, y, t_m0, t_m1, t_end, fx0, fy0, fx1, fy1, emitted, frame_start, prev_frame_start,
+                     pass_time, cursor_x, cursor_y, scale), dtype=np.float64)
     return n, full

@@ -152,12 +152,11 @@ def test_kernels_import_no_device_module_back():
 
 
 # Issue 9: no source file over ~600 lines, no function over ~80 (docstrings included).
-# These are the ones left, each at its present length: they may shrink, not grow, and
-# no new one may join them.  (The display processor's microcode loop keeps its registers
-# in locals for speed; its steps are inlined helpers.)
+# None is left over; a file or function that must be longer is listed here at its length,
+# with the reason, so it may shrink but not grow.
 MAX_FILE_LINES, MAX_FUNCTION_LINES = 600, 80
 LONG_FILES: dict[str, int] = {}
-LONG_FUNCTIONS = {("hw/display_processor_kernel.py", "run"): 141}
+LONG_FUNCTIONS: dict[tuple[str, str], int] = {}
 
 
 def _source_files():

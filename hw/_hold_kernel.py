@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ._scan_display_kernel import oldest_pair, splat
+from ._scan_display_kernel import oldest_pair, splat_row
 
 
 @njit(cache=True, inline="always")
@@ -93,6 +93,7 @@ def hold_light(times, targets, offset, gain, head, count, base, latch, tau_up, t
     seg_record = np.zeros(room, dtype=np.int64)
     seg_slice = np.zeros(room, dtype=np.int64)
     seg_lit, seg_up, seg_down = np.zeros(room), np.zeros(room), np.zeros(room)
+    acc = np.zeros((0 if instant else slices, width, 3))   # a row's light per slice, then splat_row
     for y in range(height):
         n = count[y]
         if n <= 0:
@@ -126,11 +127,12 @@ def hold_light(times, targets, offset, gain, head, count, base, latch, tau_up, t
                     else:
                         while p < pieces and seg_record[p] == j:
                             shape = seg_up[p] if rising else seg_down[p]
-                            splat(out, y, x, c, scale * (v * seg_lit[p] + (level - v) * shape), seg_slice[p],
-                                  off_y, frac_y, off_x, frac_x)
+                            acc[seg_slice[p], x, c] += scale * (v * seg_lit[p] + (level - v) * shape)
                             p += 1
                     if j + 1 < n:
                         level = v + (level - v) * decay[j, 0 if rising else 1]
+        if not instant:
+            splat_row(out, y, acc, slices, off_y, frac_y, off_x, frac_x)
 
 
 @njit(cache=True)

@@ -20,7 +20,9 @@ worked out once per row, record and slice end, the second is a table per column.
 keep the table finite (``exp(709)`` overflows) a row is cut into blocks at most
 ``30 tau / tp`` pixels wide, each with its own reference column; on a slow teaching
 mode that is one pixel per block and the loop is the plain per-pixel formula.  Records
-whose light has decayed below ``_NEGLIGIBLE`` at a slice end are skipped there.
+whose light has decayed below ``_NEGLIGIBLE`` at a slice end are skipped there, and a
+pass inside a slice adds nothing to the excitation at the slice's end once it is
+``_FADED`` e-folds old (a short phosphor: P22's green and blue decay with 26 and 17 us).
 
 ``excitation`` (H, W, C) holds, per pixel and component, the excitation just before the
 oldest kept record's first pass: what the forgotten records left (``fold_excitation``).
@@ -33,10 +35,11 @@ import math
 import numpy as np
 from numba import njit
 
-from ._scan_display_kernel import oldest_pair, splat
+from ._scan_display_kernel import oldest_pair, splat_row
 
 _NEGLIGIBLE = 1e-12    # light far below one 8-bit level (4e-3): a record that has faded out
 _BLOCK_EXPONENT = 30.0
+_FADED = -math.log(_NEGLIGIBLE * 1e-4)   # e-folds after which a pass's light is 1e-16 of it: none
 
 
 @njit(cache=True)
@@ -126,6 +129,7 @@ def phosphor_light(times, rgb, head, count, excitation, pixel_period, period, gu
     drives = np.zeros((capacity, width))
     passing = np.zeros((ends, capacity), dtype=np.int64)
     passing_count = np.zeros(ends, dtype=np.int64)
+    acc = np.zeros((0 if instant else slices, width, 3))   # a row's light per slice, then splat_row
     for c in range(guns.shape[0]):
         tau, gun, weight = taus[c], guns[c], weights[c]
         block = max(1, min(width, int(_BLOCK_EXPONENT * tau / pixel_period)))
@@ -167,14 +171,18 @@ def phosphor_light(times, rgb, head, count, excitation, pixel_period, period, gu
                             before = count_hi[i, j] if x < switch[i, j] else count_lo[i, j]
                             after = count_hi[i + 1, j] if x < switch[i + 1, j] else count_lo[i + 1, j]
                             for m in range(before, after):
-                                hit = times[y, (first + j) % capacity] + x * pixel_period + m * period
+                                age = (bounds[i + 1] - (times[y, (first + j) % capacity] + x * pixel_period
+                                                        + m * period)) / tau
                                 hits += drives[j, x]
-                                after_end += drives[j, x] * math.exp(-(bounds[i + 1] - hit) / tau)
+                                if age < _FADED:        # what is left of the pass at the slice's end
+                                    after_end += drives[j, x] * math.exp(-age)
                         amount = (excited - after_end + hits) * weight * period
                         excited = after_end
                         for channel in range(3):
-                            if tints[c, channel] != 0.0:
-                                splat(out, y, x, channel, amount * tints[c, channel], i, off_y, frac_y, off_x, frac_x)
+                            if tints[c, channel] != 0.0:     # a gun's own picture has one channel
+                                acc[i, x, channel] += amount * tints[c, channel]
+            if not instant:
+                splat_row(out, y, acc, slices, off_y, frac_y, off_x, frac_x)
 
 
 @njit(cache=True)

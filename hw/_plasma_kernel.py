@@ -13,9 +13,10 @@ Every ring slot read is ``(first + j) % K`` with j < count[y] <= K; codes index 
 
 import math
 
+import numpy as np
 from numba import njit
 
-from ._scan_display_kernel import splat
+from ._scan_display_kernel import splat_row
 
 
 @njit(cache=True, inline="always")
@@ -46,6 +47,7 @@ def plasma_light(times, rgb, head, count, codes, on, length, intensity, period,
     fields = on.shape[0]
     first_frame = _frame_of(start, period)
     last_frame = _frame_of(t, period)
+    acc = np.zeros((0 if instant else slices, width, 3))   # a row's light per slice, then splat_row
     for y in range(height):
         n = count[y]
         if n <= 0:
@@ -77,4 +79,6 @@ def plasma_light(times, rgb, head, count, codes, on, length, intensity, period,
                             p = max(lo, start + i * ds)
                             q = min(hi, start + (i + 1) * ds)
                             if q > p:
-                                splat(out, y, x, c, intensity * (q - p), i, off_y, frac_y, off_x, frac_x)
+                                acc[i, x, c] += intensity * (q - p)
+        if not instant:
+            splat_row(out, y, acc, slices, off_y, frac_y, off_x, frac_x)

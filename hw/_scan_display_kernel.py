@@ -65,23 +65,34 @@ def store(rows, times, source, index, ring_times, ring, head, count):
     return rows.shape[0]
 
 
-@njit(cache=True, inline="always")
-def splat(out, y, x, c, amount, i, off_y, frac_y, off_x, frac_x):
-    """Add ``amount`` of screen pixel (y, x), seen during slice i by an eye offset by
-    (off + frac) pixels, to the four output pixels around where it lands (bilinear)."""
+@njit(cache=True)
+def splat_row(out, y, acc, slices, off_y, frac_y, off_x, frac_x):
+    """Add a row's light, ``acc[i, x, c]`` the light of screen pixel (y, x) during slice i,
+    to ``out`` where an eye offset by (off + frac) pixels during slice i sees it: each
+    slice's row lands shifted by its offset, split bilinearly over two output rows and
+    two columns.  The shifted adds run along contiguous memory
+    (they vectorise), and ``acc`` is left zeroed for the next row."""
     height, width = out.shape[0], out.shape[1]
-    y0, x0 = y + off_y[i], x + off_x[i]
-    fy, fx = frac_y[i], frac_x[i]
-    for dy in range(2):
-        wy = (1.0 - fy) if dy == 0 else fy
-        yy = y0 + dy
-        if wy == 0.0 or not (0 <= yy < height):
-            continue
-        for dx in range(2):
-            wx = (1.0 - fx) if dx == 0 else fx
-            xx = x0 + dx
-            if wx != 0.0 and 0 <= xx < width:
-                out[yy, xx, c] += amount * wy * wx
+    cells = width * 3
+    for i in range(min(slices, acc.shape[0])):
+        src = acc[i].reshape(cells)
+        fy, fx = frac_y[i], frac_x[i]
+        for dy in range(2):
+            wy = (1.0 - fy) if dy == 0 else fy
+            yy = y + off_y[i] + dy
+            if wy == 0.0 or not (0 <= yy < height):
+                continue
+            dst = out[yy].reshape(cells)
+            for dx in range(2):
+                w = wy * ((1.0 - fx) if dx == 0 else fx)
+                shift = off_x[i] + dx                  # output column = screen column + shift
+                lo, hi = max(0, -shift), min(width, width - shift)
+                if w == 0.0 or lo >= hi:
+                    continue
+                base = 3 * shift
+                for q in range(3 * lo, 3 * hi):
+                    dst[q + base] += src[q] * w
+        src[:] = 0.0
 
 
 @njit(cache=True, inline="always")

@@ -158,26 +158,35 @@ class ShadowMaskCRT(PhosphorScreen):
         guns = self._gun_picture(exposure, pursuit)
         region = (x, y, width, height, zoom)
         if region not in self._closeups:
-            self._closeups[region] = self._closeup_dots(*region)
-        colour, px, py = self._closeups[region]
-        light = np.zeros(colour.shape, dtype=np.float32)
-        for gun in range(3):
-            mine = colour == gun
-            light[mine] = _sample_bilinear(guns[..., gun], px[mine] - self._shift[gun][0], py[mine] - self._shift[gun][1])
-        out = np.zeros((colour.size, 3), dtype=np.float32)
-        lit = colour >= 0
-        out[lit] = light[lit, None] * self._colors[colour[lit]].astype(np.float32)
+            self._closeups[region] = self._closeup_taps(*region)
+        lit, taps, fx, fy, tint = self._closeups[region]
+        flat = guns.reshape(-1)
+        top = flat[taps[0]] * (1 - fx) + flat[taps[1]] * fx
+        bottom = flat[taps[2]] * (1 - fx) + flat[taps[3]] * fx
+        out = np.zeros((height * zoom * width * zoom, 3), dtype=np.float32)
+        out[lit] = (top * (1 - fy) + bottom * fy)[:, None] * tint
         return out.reshape(height * zoom, width * zoom, 3)
 
-    def _closeup_dots(self, x, y, width, height, zoom):
-        """For each sample of a close-up: its dot's colour (-1: the mask) and the dot's
-        centre in pixel coordinates (centres of pixels at integers)."""
+    def _closeup_taps(self, x, y, width, height, zoom):
+        """What a close-up reads, worked out once per region: the samples that fall on a
+        dot (the rest is the mask), and for each the four gun-picture values around its
+        dot's centre as seen by its own gun (misconvergence shifts it) as flat indices
+        into the (height, width, 3) gun picture, the bilinear fractions and the dot's
+        colour.  The lookup ``_sample_bilinear`` would do every frame, done once."""
         sx, sy = self.pixel_size
         u = (x + (np.arange(width * zoom) + 0.5) / zoom) * sx
         v = (y + (np.arange(height * zoom) + 0.5) / zoom) * sy
         gx, gy = np.meshgrid(u, v)
         colour, cx, cy = self._dot_at(gx.ravel(), gy.ravel())
-        return colour, cx / sx - 0.5, cy / sy - 0.5
+        lit = np.flatnonzero(colour >= 0)
+        gun = colour[lit]
+        px = np.clip(cx[lit] / sx - 0.5 - self._shift[gun, 0], 0.0, self.width - 1.0)
+        py = np.clip(cy[lit] / sy - 0.5 - self._shift[gun, 1], 0.0, self.height - 1.0)
+        x0, y0 = np.floor(px).astype(np.int64), np.floor(py).astype(np.int64)
+        x1, y1 = np.minimum(x0 + 1, self.width - 1), np.minimum(y0 + 1, self.height - 1)
+        taps = [(row * self.width + col) * 3 + gun for row, col in ((y0, x0), (y0, x1), (y1, x0), (y1, x1))]
+        fx, fy = (px - x0).astype(np.float32), (py - y0).astype(np.float32)
+        return lit, taps, fx, fy, self._colors[gun].astype(np.float32)
 
 
 def _check_misconvergence(misconvergence) -> np.ndarray:

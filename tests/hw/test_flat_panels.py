@@ -246,3 +246,29 @@ def test_the_readme_example_of_the_display_devices_runs_and_says_true():
     namespace = {}
     exec(compile(block, "README.md", "exec"), namespace)
     assert namespace["plasma"].code(128).tolist() == [0, 0, 0, 0, 0, 0, 0, 1]
+
+
+@settings(max_examples=40, deadline=None)
+@given(off_x=st.lists(st.integers(-9, 9), min_size=1, max_size=4), off_y=st.integers(-3, 3),
+       fx=st.sampled_from([0.0, 0.25, 0.5, 0.999]), fy=st.sampled_from([0.0, 0.5, 0.75]), y=st.integers(0, 4))
+def test_splat_row_lands_each_slice_where_the_eye_sees_it(off_x, off_y, fx, fy, y):
+    """The eye's bilinear landing of a row's light, slice by slice, against the plain
+    per-cell formula; light shifted off the picture is lost, nothing is written out of it."""
+    from hw._scan_display_kernel import splat_row
+
+    slices, height, width = len(off_x), 5, 7
+    rng = np.random.default_rng(len(off_x) * 100 + y)
+    acc = rng.random((slices, width, 3))
+    expected = np.zeros((height, width, 3))
+    for i in range(slices):
+        for x in range(width):
+            for dy, wy in ((0, 1 - fy), (1, fy)):
+                for dx, wx in ((0, 1 - fx), (1, fx)):
+                    yy, xx = y + off_y + dy, x + off_x[i] + dx
+                    if 0 <= yy < height and 0 <= xx < width:
+                        expected[yy, xx] += acc[i, x] * wy * wx
+    out = np.zeros((height, width, 3))
+    eye = (np.full(slices, off_y, np.int64), np.full(slices, fy), np.array(off_x, np.int64), np.full(slices, fx))
+    splat_row(out, y, acc, slices, *eye)
+    assert np.allclose(out, expected, rtol=1e-12, atol=1e-15)
+    assert not acc.any()                                  # left zeroed for the next row

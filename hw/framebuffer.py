@@ -59,8 +59,9 @@ def _dtype_for(depth: int):
     return np.uint32
 
 
-def _integers(value, name: str, maximum: int) -> np.ndarray:
-    """``value`` (an int or an array of ints) as an int64 array within 0..maximum.
+def _integers(value, name: str, maximum: int, as_int64: bool = True) -> np.ndarray:
+    """``value`` (an int or an array of ints) as an int64 array within 0..maximum (in its
+    own integer dtype with ``as_int64=False``).
 
     Floats, bools and other types raise TypeError (a pixel value or an address is a
     whole number); integers out of range, even ones too large for int64, ValueError.
@@ -75,10 +76,10 @@ def _integers(value, name: str, maximum: int) -> np.ndarray:
     if arr.dtype.kind not in "iu":
         raise TypeError(f"{name} must be integers, got {arr.dtype.name} {_short(value)}")
     if arr.size:
-        low, high = arr.min(), arr.max()
+        low, high = (0 if arr.dtype.kind == "u" else arr.min()), arr.max()
         if low < 0 or high > maximum:
             raise ValueError(f"{name} holds {int(low if low < 0 else high)}, outside 0..{maximum}")
-    return arr.astype(np.int64, copy=False)
+    return arr.astype(np.int64, copy=False) if as_int64 else arr
 
 
 def _short(value) -> str:
@@ -214,9 +215,9 @@ class FrameBuffer:
         self.generation += 1
 
     # ------------------------------------------------------------------ checks
-    def _check_value(self, value, name: str = "value"):
+    def _check_value(self, value, name: str = "value", as_int64: bool = True):
         try:
-            return _integers(value, name, self.max_value)
+            return _integers(value, name, self.max_value, as_int64)
         except ValueError as error:
             raise ValueError(f"{error}: it does not fit in {self.depth} bits") from None
 
@@ -282,7 +283,7 @@ class FrameBuffer:
 
     def load(self, array, page: int | None = None) -> None:
         """Copy a whole (height, width) array of pixel values into a page (checked)."""
-        array = self._check_value(array, "array")
+        array = self._check_value(array, "array", as_int64=False)    # checked in range: copied as it is
         if array.shape != (self.height, self.width):
             raise ValueError(f"array must have shape {(self.height, self.width)}, got {array.shape}")
         p = self._page_arg(page)

@@ -5,11 +5,12 @@ Run:  python -m tests.perf.bench_displays [--quick]
 For every device on the scan-out of a VGA 640x480 machine whose picture changes every
 frame (a bar and a ramp moving, colour bars below):
 
-* follow: milliseconds per frame to scan the frame and take the device's records (the
-  machine alone is printed too: it includes this benchmark's own host program, which
-  builds and loads a new 640x480 picture every frame); ``x real`` = the frame period over
-  that; ``device`` = the frame period over the device's own share (follow minus the
-  machine alone), how far the device alone keeps ahead of its signal;
+* follow: milliseconds per frame to scan the frame and take the device's records, best
+  of three runs of 30 frames (the machine alone is printed too: it includes this
+  benchmark's own host program, which builds and loads a new 640x480 picture every
+  frame); ``x real`` = the frame period over that; ``device`` = the frame period over
+  the device's own share (follow minus the machine alone), how far the device alone
+  keeps ahead of its signal;
 * look: milliseconds for one picture of the eye's 1/30 s exposure, beside a numpy
   implementation of the same law of light (``reference_light``: vectorised over
   pixels, a Python loop over records and passes), and their ratio;
@@ -204,16 +205,16 @@ def check() -> None:
 
 
 # ---------------------------------------------------------------------------- main
-def _follow_ms(make, frames: int = 60):
+def _follow_ms(make, frames: int = 30, repeats: int = 3):
+    """(device, seconds per frame): the best of ``repeats`` runs of ``frames`` frames (the
+    machine is shared)."""
     m = hw.Machine(timing=hw.timing.VGA_640x480_60, depth=24, pages=1)
     device = make(m) if make is not None else None
     moving_picture(m)
     m.run_frames(10)
     if device is not None:
         device.image(1 / 30)
-    t0 = time.perf_counter()
-    m.run_frames(frames)
-    follow = (time.perf_counter() - t0) / frames
+    follow = best(lambda: m.run_frames(frames), repeats=repeats) / frames
     return device, follow
 
 

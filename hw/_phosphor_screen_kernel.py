@@ -110,13 +110,9 @@ def phosphor_light(times, rgb, head, count, excitation, pixel_period, period, gu
     """
     height, capacity, width = rgb.shape[0], rgb.shape[1], rgb.shape[2]
     ends = 1 if instant else slices + 1
-    bounds = np.empty(ends)
-    if instant:
-        bounds[0] = t
-    else:
-        for b in range(slices):
-            bounds[b] = start + b * ds
-        bounds[slices] = t
+    bounds = np.full(ends, t)                         # the instant, or the slices' ends up to t
+    for b in range(ends - 1):
+        bounds[b] = start + b * ds
     big = 1 << 40                                     # the newest record repeats up to now
     count_hi = np.zeros((ends, capacity), dtype=np.int64)
     count_lo = np.zeros((ends, capacity), dtype=np.int64)

@@ -3,8 +3,9 @@
 Target (issue 9): at least 4,000,000 drawn vectors per wall-clock second for a
 10,000-vector file refreshing 60 times a second (issue 4 asked 600,000).  Prints, for files of
 1k, 10k and 100k short vectors, the refresh rate their timing gives them, the vectors
-drawn per wall second and the real-time factor; then the cost per vector for three
-vector lengths (cost should be linear in number and length); then the same pictures
+drawn per wall second and the real-time factor (the fastest of three runs); then the
+cost per vector for three vector lengths (cost should be linear in number and length);
+then the same pictures
 computed the straightforward way (scikit-image ``draw.line`` per vector into a float
 buffer, numpy exponential decay per picture) on the same data, and the ratio.
 
@@ -74,6 +75,11 @@ def simulate(df: DisplayFile, seconds: float = 1.0, phosphor: str = "P39"):
     return time.perf_counter() - start, drawn, dp.refresh_rate_hz
 
 
+def best_simulation(df: DisplayFile, seconds: float = 1.0, repeats: int = 3):
+    """``simulate`` ``repeats`` times, the fastest run (the machine is shared)."""
+    return min(simulate(df, seconds) for _ in range(repeats))
+
+
 def peer_pictures(df: DisplayFile, frames: int = 3):
     """The straightforward way on the same beam: skimage.draw.line per vector, numpy decay."""
     from skimage.draw import line
@@ -125,7 +131,7 @@ def main() -> None:
     print(f"{'vectors':>8} {'refresh Hz':>10} {'drawn/sim s':>12} {'wall s':>8} {'vectors/wall s':>15} {'x real time':>12}")
     rates = {}
     for n in (1_000, 10_000, 100_000):
-        wall, drawn, hz = simulate(walk_file(n, 10))
+        wall, drawn, hz = best_simulation(walk_file(n, 10))
         rates[n] = drawn / wall
         print(f"{n:>8} {hz:>10.1f} {drawn:>12,} {wall:>8.3f} {drawn / wall:>15,.0f} {1 / wall:>12.2f}")
     verdict = "meets" if rates[10_000] >= 4_000_000 else "MISSES"
@@ -142,8 +148,8 @@ def main() -> None:
               f"{marginal / length * 1e9:6.2f} ns per beam unit")
 
     df = walk_file(1_000, 10)
-    peer_wall, peer_drawn = peer_pictures(df)
-    ours_wall, ours_drawn, _ = simulate(df, seconds=3 / FPS)
+    peer_wall, peer_drawn = min(peer_pictures(df) for _ in range(3))
+    ours_wall, ours_drawn, _ = best_simulation(df, seconds=3 / FPS)
     ratio = (ours_drawn / ours_wall) / (peer_drawn / peer_wall)
     print(f"\npeer (skimage.draw.line per vector + numpy decay), 1k vectors: "
           f"{peer_drawn / peer_wall:,.0f} vectors/s; ours {ours_drawn / ours_wall:,.0f} vectors/s; "

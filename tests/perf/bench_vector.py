@@ -5,9 +5,9 @@ Target (issue 9): at least 4,000,000 drawn vectors per wall-clock second for a
 1k, 10k and 100k short vectors, the refresh rate their timing gives them, the vectors
 drawn per wall second and the real-time factor (the fastest of three runs); then the
 cost per vector for three vector lengths (cost should be linear in number and length);
-then the same pictures
-computed the straightforward way (scikit-image ``draw.line`` per vector into a float
-buffer, numpy exponential decay per picture) on the same data, and the ratio.
+then the same pictures computed the straightforward way (scikit-image ``draw.line`` per
+vector into a float buffer, numpy exponential decay per picture) on the same data, and
+the ratio.
 
 Run: ``python -m tests.perf.bench_vector`` (or ``python tests/perf/bench_vector.py``).
 ``--quick`` (and tests/test_benchmarks.py) runs ``check()``: ours and the scikit-image

@@ -74,7 +74,7 @@ def splat_row(out, y, acc, slices, off_y, frac_y, off_x, frac_x):
     (they vectorise), and ``acc`` is left zeroed for the next row."""
     height, width = out.shape[0], out.shape[1]
     cells = width * 3
-    for i in range(min(slices, acc.shape[0])):
+    for i in range(min(slices, acc.shape[0], off_y.size, frac_y.size, off_x.size, frac_x.size)):
         src = acc[i].reshape(cells)
         fy, fx = frac_y[i], frac_x[i]
         for dy in range(2):

@@ -70,8 +70,8 @@ def splat_row(out, y, acc, slices, off_y, frac_y, off_x, frac_x):
     """Add a row's light, ``acc[i, x, c]`` the light of screen pixel (y, x) during slice i,
     to ``out`` where an eye offset by (off + frac) pixels during slice i sees it: each
     slice's row lands shifted by its offset, split bilinearly over two output rows and
-    two columns.  The shifted adds run along contiguous memory
-    (they vectorise), and ``acc`` is left zeroed for the next row."""
+    two columns.  The shifted adds run along contiguous memory (they vectorise), and
+    ``acc`` is left zeroed for the next row."""
     height, width = out.shape[0], out.shape[1]
     cells = width * 3
     for i in range(min(slices, acc.shape[0], off_y.size, frac_y.size, off_x.size, frac_x.size)):

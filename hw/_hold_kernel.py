@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ._scan_display_kernel import oldest_pair, splat_row
+from ._scan_display_kernel import oldest_pair, slice_overlap, slices_of, splat_row
 
 
 @njit(cache=True, inline="always")
@@ -63,10 +63,9 @@ def _row_shapes(times, y, first, n, capacity, latch, tau_up, tau_down, duty, per
         lo, hi = max(u, start), min(u_next, t)
         if hi <= lo:
             continue
-        i0 = max(0, int(math.floor((lo - start) / ds)))
-        i1 = min(slices - 1, int(math.floor((hi - start) / ds)))
+        i0, i1 = slices_of(lo, hi, start, ds, slices)
         for i in range(i0, i1 + 1):
-            a, b = max(lo, start + i * ds), min(hi, start + (i + 1) * ds)
+            a, b = slice_overlap(lo, hi, start, ds, i)
             if b <= a or pieces >= seg_record.shape[0]:
                 continue
             lit, up = _shape(u, tau_up, a, b, duty, period)

@@ -16,7 +16,7 @@ import math
 import numpy as np
 from numba import njit
 
-from ._scan_display_kernel import splat_row
+from ._scan_display_kernel import slice_overlap, slices_of, splat_row
 
 
 @njit(cache=True, inline="always")
@@ -73,11 +73,9 @@ def plasma_light(times, rgb, head, count, codes, on, length, intensity, period,
                         lo, hi = max(a, start), min(b, t)
                         if hi <= lo:
                             continue
-                        i0 = max(0, int(math.floor((lo - start) / ds)))
-                        i1 = min(slices - 1, int(math.floor((hi - start) / ds)))
+                        i0, i1 = slices_of(lo, hi, start, ds, slices)
                         for i in range(i0, i1 + 1):
-                            p = max(lo, start + i * ds)
-                            q = min(hi, start + (i + 1) * ds)
+                            p, q = slice_overlap(lo, hi, start, ds, i)
                             if q > p:
                                 acc[i, x, c] += intensity * (q - p)
         if not instant:

@@ -5,6 +5,8 @@ Rings: ``ring_times`` (H, K), ``ring`` (H, K, W, 3), ``head`` (H,) the newest sl
 (0 <= row < H, sources as wide as the ring), so the loops index only what was checked.
 """
 
+import math
+
 import numpy as np
 from numba import njit
 
@@ -63,6 +65,19 @@ def store(rows, times, source, index, ring_times, ring, head, count):
             ring[y, k, x, 2] = source[src, x, 2]
         count[y] = min(count[y] + 1, capacity)
     return rows.shape[0]
+
+
+@njit(cache=True, inline="always")
+def slices_of(lo, hi, start, ds, slices):
+    """The slices [start + i ds, start + (i + 1) ds] of an exposure that the interval
+    [lo, hi] reaches: i from the first to the last (both clamped to 0 .. slices - 1)."""
+    return max(0, int(math.floor((lo - start) / ds))), min(slices - 1, int(math.floor((hi - start) / ds)))
+
+
+@njit(cache=True, inline="always")
+def slice_overlap(lo, hi, start, ds, i):
+    """The part (a, b) of [lo, hi] inside slice i (empty when b <= a)."""
+    return max(lo, start + i * ds), min(hi, start + (i + 1) * ds)
 
 
 @njit(cache=True)

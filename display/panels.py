@@ -16,6 +16,8 @@ Example
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
 import numpy as np
 
 from .layout import ACCENT, DIM, INK, PANEL, canvas, text_panel, vstack
@@ -23,6 +25,8 @@ from .text import draw_text, fill_rect, outline_rect, text_size
 
 __all__ = ["format_si", "beam_state_text", "register_lines", "register_panel", "timing_bars", "LutPanel",
            "LIGHT_CAPTIONS", "phosphor_caption"]
+
+_PADDING = 6   # the register panel's margin (text_panel's default)
 
 #: what each exposure mode of a scene shows, in the words of a caption
 LIGHT_CAPTIONS = {
@@ -80,16 +84,28 @@ def register_lines(video) -> list[str]:
         f"time {format_si(b.time, 's')}",
         f"line {format_si(t.line_rate_hz, 'Hz')}  field {format_si(t.field_rate_hz, 'Hz')}",
         f"pixel clock {format_si(t.pixel_clock_hz, 'Hz')}",
-        f"pages: visual {fb.visual_page}  active {fb.active_page}  flips {video.flips}",
+        _pages_line(fb.visual_page, fb.active_page, video.flips),
     ]
 
 
+def _pages_line(visual: int, active: int, flips: int) -> str:
+    return f"pages: visual {visual}  active {active}  flips {flips}"
+
+
 def register_panel(video, extra=(), width: int | None = None) -> np.ndarray:
-    """The register readout as a panel (plus any ``extra`` lines)."""
+    """The register readout as a panel (plus any ``extra`` lines).
+
+    Without a ``width`` it is as wide as the widest line the readout can show (the beam
+    in a retrace with its sync, a six-digit flip count), so it keeps its size while the
+    beam moves and a headless animation's frames stay one size."""
     lines = register_lines(video) + list(extra)
     colours = [INK, INK, ACCENT if video.beam.h_blank or video.beam.v_blank else INK] + \
         [INK] * (len(lines) - 3)
-    return text_panel(lines, width=width, colors=colours)
+    if width is None:
+        retraces = [SimpleNamespace(v_blank=v, v_sync=True, h_blank=True, h_sync=True) for v in (False, True)]
+        widest = lines + [beam_state_text(b) for b in retraces] + [_pages_line(0, 0, 10**6 - 1)]
+        width = max(text_size(s)[0] for s in widest) + 2 * _PADDING
+    return text_panel(lines, width=width, colors=colours, padding=_PADDING)
 
 
 def timing_bars(video, width: int = 512) -> np.ndarray:

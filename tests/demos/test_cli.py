@@ -153,8 +153,10 @@ def test_an_output_folder_that_cannot_be_written_fails_before_rendering(tmp_path
 
 
 def test_the_default_render_covers_one_whole_frame_with_its_vertical_retrace(tmp_path, capsys):
-    assert main(["refresh", "--headless", "--no-gif", "--out", str(tmp_path)]) == 0
+    """The README's first command without a screen: PNG frames and the GIF (every frame one size)."""
+    assert main(["refresh", "--headless", "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
+    assert (tmp_path / "refresh.gif").is_file()
     frame_period = demos.load("refresh").Demo().timing.frame_period
     frames = len(list(tmp_path.glob("refresh_*.png")))
     assert frames * demos.load("refresh").Demo.default_speed / 25 > frame_period

@@ -88,6 +88,19 @@ def test_register_readout_names_the_retrace():
     assert any("vertical retrace" in line for line in render.register_lines(m.video))
 
 
+def test_register_panel_keeps_one_size_as_the_beam_moves():
+    """Painting, horizontal retrace with its sync, vertical retrace: one panel size, so a
+    headless animation's frames (one GIF) and a window's layout stay put."""
+    m = _machine()
+    shapes = {render.register_panel(m.video).shape}
+    m.video.step_pixel(T16.h_active + T16.h_front_porch)          # in the horizontal sync pulse
+    assert m.video.beam.h_sync
+    shapes.add(render.register_panel(m.video).shape)
+    m.video.run_to_vblank()
+    shapes.add(render.register_panel(m.video).shape)
+    assert len(shapes) == 1, shapes
+
+
 def test_step_targets_are_the_next_boundaries():
     m = _machine()
     m.video.step_pixel(3)

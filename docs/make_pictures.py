@@ -30,7 +30,7 @@ STILLS = {
     "raster-vs-vector": ("raster-vs-vector", 0.5, ""),
     "raster-vs-vector-zoom": ("raster-vs-vector", 0.5, "z"),
     "algorithms": ("algorithms", 3.0, ""),
-    "clipping": ("clipping", 2.0, ""),
+    "clipping": ("clipping", 2.6, ""),          # a line clipped at two edges: a three-step trace
     "curves": ("curves", 2.0, ""),
     "3d": ("3d", 2.0, ""),
     "projections": ("projections", 2.0, ""),
